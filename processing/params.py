@@ -56,6 +56,18 @@ SPECS: tuple[Spec, ...] = (
     Spec("coverage_by_class", "COVERAGE_BY_CLASS",
          "Coverage target per class (CLASS=FRACTION; …)", advanced=True),
     Spec("targets", "TARGET_CLASSES", "Elements to scan"),
+    # scan quality: what counts as seen, and what the plan must register
+    Spec("max_incidence", "MAX_INCIDENCE", "Largest incidence angle (degrees)", minimum=0.1,
+         maximum=90.0),
+    Spec("min_range", "MIN_RANGE", "Minimum scanner range (m)", advanced=True, minimum=0.0),
+    Spec("angular_step", "ANGULAR_STEP", "Scanner angular step (degrees)", advanced=True,
+         minimum=1e-6),
+    Spec("max_spacing", "MAX_SPACING", "Largest point spacing (m)", advanced=True,
+         minimum=1e-6),
+    Spec("column_views", "COLUMN_VIEWS", "Columns seen from two sides (90° apart)",
+         advanced=True),
+    Spec("min_overlap", "MIN_OVERLAP", "Registration overlap between scans (m of surface)",
+         advanced=True, minimum=1e-6),
     Spec("robot_radius", "ROBOT_RADIUS", "Platform radius (m)", minimum=0.0),
     Spec("safety", "SAFETY_DISTANCE", "Safety distance of stations (m)", minimum=0.0),
     Spec("doors_as_stations", "DOORS_AS_STATIONS", "Add a station in every door"),
@@ -148,9 +160,11 @@ _INPUT_GROUP = ("layers", "units", "crs", "origin", "rotation", "scale", "door_w
 INPUT_FIELDS = tuple(n for n in _INPUT_GROUP if n in FIELDS)
 DISCRETISE = ("resolution", "step", "curve_tolerance")
 CANDIDATE_FIELDS = ("grid", "robot_radius", "safety", "solid_classes")
-VISIBILITY = ("max_range", "ray_spacing", "sight_obstacles", "doors_block_sight")
-SELECTION = ("coverage", "targets", "coverage_of", "max_stations", "selector",
-             "selector_time_limit", "doors_as_stations", "element_threshold")
+VISIBILITY = ("max_range", "min_range", "max_incidence", "angular_step", "max_spacing",
+              "ray_spacing", "sight_obstacles", "doors_block_sight")
+SELECTION = ("coverage", "coverage_by_class", "targets", "coverage_of", "max_stations",
+             "selector", "selector_time_limit", "column_views", "min_overlap",
+             "doors_as_stations", "element_threshold")
 ROUTE_FIELDS = ("start", "robot_radius", "nav_obstacles", "nav_resolution", "reachable_only",
                 "bridge", "seed", "aco_ants", "aco_iterations")
 #: Every engine parameter but the input group: what scanplan:route shows

@@ -292,6 +292,7 @@ def _requirements_report(result: PlanResult) -> dict:
         return {}
     rank = {int(s): k + 1 for k, s in enumerate(result.selection.stations)}
     return {
+        "greedy_repaired_count": req.repaired_count,
         "column_views": {"asked": result.config.column_views,
                          "added_stations": [rank[s] for s in req.added_for_columns],
                          "columns_unmet": req.columns_unmet},

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
+from scipy import sparse
 from scipy.sparse import csgraph
 
 from .candidates import Candidates, candidates
@@ -31,7 +32,7 @@ from .navigation import (
 )
 from .readers import read_plan
 from .route import Tour, best_route
-from .selection import Selection, fixed_selection, select
+from .selection import Selection, _greedy_order, fixed_selection, select
 from .visibility import Visibility, visibility
 
 #: progress(stage, fraction 0..1, message)
@@ -201,7 +202,7 @@ def plan(source: str | FloorPlan, config: PlanConfig | None = None,
     else:
         sel = select(vis.matrix, config, forced=forced, eligible=eligible,
                      target_class=grid.target_class)
-    req = _requirements(fp, grid, vis, sel, observers, eligible, config, notes)
+    req = _requirements(fp, grid, vis, sel, observers, eligible, forced, config, notes)
     st.done("selection", f"{len(sel.stations)} stations, coverage {sel.coverage:.3f}")
     stations = sel.stations
     if not route:
@@ -263,50 +264,137 @@ def plan(source: str | FloorPlan, config: PlanConfig | None = None,
                       notes=fp.notes + notes, drivable=drivable, requirements=req)
 
 
-def _requirements(fp, grid, vis, sel, observers, eligible, config, notes):
-    """Columns from two sides and registration overlap: stations added to the selection."""
-    from .classes import CLASS_CODES
-    from .requirements import Requirements, column_views, connect, overlap_graph
+def _requirements(fp, grid, vis, sel, observers, eligible, forced, config, notes):
+    """Columns from two sides and registration overlap. Greedily: the selection plus the
+    stations they need, or, for registration, a greedy that stays connected as it goes
+    plus the columns' (the smaller plan). With an exact selector, the integer programme of
+    all requirements then looks for a plan with fewer stations."""
+    from .requirements import (
+        Requirements,
+        column_seers,
+        column_views,
+        connect_on,
+        connected_greedy,
+        overlap_graph,
+        seen_from_two_sides,
+    )
 
     req = Requirements()
-    stations = [int(s) for s in sel.stations]
+    columns = _columns(fp, grid) if config.column_views else {}
+    need = None if config.min_overlap is None else config.min_overlap / grid.res
+    graph = None
+    if need is not None:  # metres of surface in cells along it
+        usable = eligible.copy()
+        usable[forced] = True
+        usable[sel.stations] = True
+        pool = np.flatnonzero(usable)
+        ov = overlap_graph(vis.matrix, pool, need).tocoo()
+        n = len(observers)
+        graph = sparse.csr_matrix((ov.data, (pool[ov.row], pool[ov.col])), shape=(n, n))
+
+    def repaired(base):
+        stations = [int(s) for s in base]
+        cols, unmet, joins, registered = [], [], [], None
+        if columns:
+            cols, unmet = column_views(vis.matrix.tocsc(), stations, observers, columns,
+                                       eligible)
+        if graph is not None:
+            joins, registered = connect_on(graph, stations + cols)
+        return stations + cols + joins, cols, unmet, joins, registered
+
+    tries = [repaired(sel.stations)]
+    if graph is not None and sel.goal_masks:
+        base = connected_greedy(vis.matrix, graph, sel.goal_masks, forced, eligible)
+        if base is not None:
+            tries.append(repaired(base))
+    stations, req.added_for_columns, req.columns_unmet, req.added_for_overlap, \
+        req.registered = min(tries, key=lambda t: (not t[4] if graph is not None else 0,
+                                                   len(t[0])))
+    req.repaired_count = len(stations)
+    if list(stations) != [int(s) for s in sel.stations]:
+        if len(tries) > 1 and stations == tries[1][0]:
+            notes.append(f"--min-overlap: the greedy that keeps the scans joined as it goes "
+                         f"needs {len(stations)} stations, against {len(tries[0][0])} for "
+                         "the coverage greedy joined afterwards")
+        sel.stations = _greedy_order(vis.matrix, np.array(stations, dtype=np.int64), forced)
+        sel.covered = np.asarray(vis.matrix[sel.stations].sum(axis=0)).ravel() > 0
+    if sel.exact_status == "with the column and overlap requirements":
+        _exact_requirements(vis, sel, observers, eligible, forced, columns, graph, req,
+                            config, notes)
     if config.column_views:
-        keep = grid.point_class == CLASS_CODES["column"]
-        if fp.controlled is not None:
-            keep &= fp.controlled[grid.point_element]
-        cells = grid.target_index.ravel()[grid.point_cell]
-        columns = {}
-        for eid in np.unique(fp.element_ids[grid.point_element[keep]]):
-            members = fp.element_ids == eid
-            pts = keep & members[grid.point_element] & (cells >= 0)
-            c = shapely.union_all(fp.geometry[members]).centroid
-            columns[str(eid)] = ((c.x, c.y), np.unique(cells[pts]))
-        req.added_for_columns, req.columns_unmet = column_views(
-            vis.matrix.tocsc(), stations, observers, columns, eligible)
-        stations += req.added_for_columns
+        seers = column_seers(vis.matrix.tocsc(), observers, columns)
+        met = seen_from_two_sides(seers, sel.stations)
+        req.columns_unmet = [k for k in columns if k not in met]
         notes.append(f"--column-views: {len(req.added_for_columns)} station(s) added; "
-                     f"{len(columns) - len(req.columns_unmet)} of {len(columns)} columns seen "
-                     "from two sides" + (f"; not possible for {', '.join(req.columns_unmet)}"
-                                         if req.columns_unmet else ""))
-    if config.min_overlap is not None:
-        need = config.min_overlap / grid.res  # metres of surface in cells along it
-        req.added_for_overlap, req.registered = connect(vis.matrix, stations, eligible, need)
-        stations += req.added_for_overlap
+                     f"{len(met)} of {len(columns)} columns seen from two sides" + (
+                         f"; not possible for {', '.join(req.columns_unmet)}"
+                         if req.columns_unmet else ""))
+    if need is not None:
         notes.append(f"--min-overlap {config.min_overlap}: {len(req.added_for_overlap)} "
                      "station(s) added to join the scans; " + (
                          "the overlap graph is connected" if req.registered else
                          "some stations share too little with the rest to register"))
-    if len(stations) > len(sel.stations):
-        sel.stations = np.array(stations, dtype=np.int64)
-        sel.covered = np.asarray(vis.matrix[sel.stations].sum(axis=0)).ravel() > 0
-        if sel.method == "exact":
-            notes.append("the exact selector minimised the coverage stations; the column and "
-                         "overlap requirements then added stations greedily")
-    if len(stations) > 1:
+    if len(sel.stations) > 1:
         ov = overlap_graph(vis.matrix, sel.stations, 1).tocoo()
         req.overlap_edges = [(int(sel.stations[i]), int(sel.stations[j]), float(v * grid.res))
                              for i, j, v in zip(ov.row, ov.col, ov.data, strict=True) if i < j]
     return req
+
+
+def _columns(fp, grid) -> dict[str, tuple]:
+    """Every controlled column: id -> (centre, its target cells)."""
+    from .classes import CLASS_CODES
+
+    keep = grid.point_class == CLASS_CODES["column"]
+    if fp.controlled is not None:
+        keep &= fp.controlled[grid.point_element]
+    cells = grid.target_index.ravel()[grid.point_cell]
+    columns = {}
+    for eid in np.unique(fp.element_ids[grid.point_element[keep]]):
+        members = fp.element_ids == eid
+        pts = keep & members[grid.point_element] & (cells >= 0)
+        c = shapely.union_all(fp.geometry[members]).centroid
+        columns[str(eid)] = ((c.x, c.y), np.unique(cells[pts]))
+    return columns
+
+
+def _exact_requirements(vis, sel, observers, eligible, forced, columns, graph, req, config,
+                        notes):
+    """The integer programme of coverage, columns and registration together; its plan
+    replaces the greedily repaired one when it needs fewer stations."""
+    from . import exact_requirements
+    from .requirements import column_seers
+    from .selection import exact_time_limit
+
+    seers = None
+    if columns:
+        seers = column_seers(vis.matrix.tocsc(), observers, columns)
+        seers = {k: v for k, v in seers.items() if k not in req.columns_unmet}
+    if not req.registered:
+        graph = None  # the candidates cannot join the scans: coverage and columns only
+    res = exact_requirements.solve(vis.matrix, sel.goal_masks, forced, eligible, seers, graph,
+                                   len(sel.stations), exact_time_limit(config))
+    asked = " and ".join(w for w, on in (("--column-views", bool(columns)),
+                                         ("--min-overlap", graph is not None)) if on) \
+        or "nothing more (no column, no overlap to enforce)"
+    sel.exact_time_s = res.time_s
+    sel.lower_bound = res.lower_bound
+    sel.exact_status = f"{res.status}; coverage with {asked}, {res.rounds} round(s)"
+    if res.stations is not None and len(res.stations) < len(sel.stations):
+        sel.stations = _greedy_order(vis.matrix, res.stations, forced)
+        sel.covered = np.asarray(vis.matrix[sel.stations].sum(axis=0)).ravel() > 0
+        sel.method = "exact"
+        sel.exact_count = len(res.stations)
+        req.added_for_columns, req.added_for_overlap = [], []
+        notes.append(f"the integer programme chose the stations for coverage with {asked} "
+                     f"together: {len(res.stations)} against {req.repaired_count} by greedy "
+                     "repair")
+    elif res.proven:
+        sel.exact_count = len(sel.stations)
+    if graph is not None:
+        sub = graph[sel.stations][:, sel.stations]
+        req.registered = len(sel.stations) <= 1 or \
+            csgraph.connected_components(sub, directed=False)[0] == 1
 
 
 def given_points(fp: FloorPlan, obs, xy_world: np.ndarray, option: str) -> Candidates:

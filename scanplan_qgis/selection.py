@@ -33,6 +33,8 @@ class Selection:
     exact_status: str = "not run"
     exact_time_s: float = 0.0
     goals: list = field(default_factory=list)  # (name, cells to cover, basis) per goal
+    # (name, cell mask, cells to cover, basis) per goal: what other models build on
+    goal_masks: list = field(default_factory=list, repr=False)
 
     @property
     def gap(self) -> float | None:
@@ -120,15 +122,28 @@ def select(matrix: sparse.csr_matrix, config: PlanConfig,
     covered = np.asarray(matrix[stations].sum(axis=0)).ravel() > 0
     sel = Selection(stations=stations, covered=covered, coverable=coverable, basis=basis,
                     greedy_count=greedy_count, goal=goal, backtracked_count=len(stations),
-                    goals=[(name, g, b) for name, _, g, b in goals])
-    if config.selector == "greedy" or (config.selector == "auto" and (
-            matrix.nnz > AUTO_MAX_NNZ or int(eligible.sum()) > AUTO_MAX_CANDIDATES)):
+                    goals=[(name, g, b) for name, _, g, b in goals], goal_masks=goals)
+    if config.selector == "greedy" or too_large_for_auto(matrix, eligible, config):
         if config.selector == "auto":
             sel.exact_status = "skipped: too large for --selector auto (use exact)"
         return sel
-    limit = config.selector_time_limit if config.selector == "exact" else min(
+    if config.column_views or config.min_overlap is not None:
+        # the integer programme with those requirements (exact_requirements) does it all
+        sel.exact_status = "with the column and overlap requirements"
+        return sel
+    return _exact(matrix, sel, forced, eligible, exact_time_limit(config), goals)
+
+
+def too_large_for_auto(matrix: sparse.csr_matrix, eligible: np.ndarray,
+                       config: PlanConfig) -> bool:
+    return config.selector == "auto" and (matrix.nnz > AUTO_MAX_NNZ
+                                          or int(eligible.sum()) > AUTO_MAX_CANDIDATES)
+
+
+def exact_time_limit(config: PlanConfig) -> float:
+    """The exact selector's time limit: ``--time-limit``, at most 15 s under auto."""
+    return config.selector_time_limit if config.selector == "exact" else min(
         config.selector_time_limit, AUTO_TIME_LIMIT)
-    return _exact(matrix, sel, forced, eligible, limit, goals)
 
 
 def _goals(config: PlanConfig, coverable: np.ndarray, target_class, n_t: int):
@@ -206,16 +221,34 @@ def weighted_cells(matrix: sparse.csr_matrix, cells: np.ndarray | None = None):
     return inc, np.array(weights, dtype=float)
 
 
-def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
-           eligible: np.ndarray, time_limit: float, goals) -> Selection:
-    """Minimum stations meeting every goal, by integer programming:
-    min sum x_c  s.t.  y_g <= sum_{c sees g} x_c,  sum_{g in goal k} w_g y_g >= goal_k,
-    x binary, 0 <= y <= 1 (y is integral at the optimum)."""
-    import time
+@dataclass
+class CoverageModel:
+    """The covering programme over x (one binary per candidate) and y (one per weighted
+    cell): min sum x  s.t.  y_g <= sum_{c sees g} x_c,  sum_{g in goal k} w_g y_g >= goal_k,
+    0 <= y <= 1 (y is integral at the optimum). Other models add columns and rows to it."""
 
-    from scipy.optimize import Bounds, LinearConstraint, milp
+    n: int  # candidates (the first n variables)
+    lo: np.ndarray
+    hi: np.ndarray
+    rows: sparse.csr_matrix  # constraint rows over all variables
+    row_lo: np.ndarray
+    row_hi: np.ndarray
 
-    t0 = time.perf_counter()
+    @property
+    def n_vars(self) -> int:
+        return len(self.lo)
+
+    def cost(self) -> np.ndarray:
+        return np.concatenate([np.ones(self.n), np.zeros(self.n_vars - self.n)])
+
+    def integrality(self) -> np.ndarray:
+        return self.cost()
+
+
+def coverage_model(matrix: sparse.csr_matrix, goals, forced: np.ndarray,
+                   eligible: np.ndarray, drop_dominated: bool = True) -> CoverageModel:
+    """The covering programme of ``goals``; ``drop_dominated`` fixes to 0 the candidates
+    another sees more than (valid for coverage alone, not with other requirements)."""
     n = matrix.shape[0]
     blocks = [weighted_cells(matrix, np.flatnonzero(mask)) for _, mask, _, _ in goals]
     inc = sparse.vstack([b[0] for b in blocks]).tocsr()
@@ -224,27 +257,41 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
     lo = np.zeros(n + g)
     hi = np.ones(n + g)
     hi[:n][~eligible] = 0
-    hi[:n][_dominated(inc, eligible)] = 0  # never needed: another sees all it sees
+    if drop_dominated:
+        hi[:n][_dominated(inc, eligible)] = 0  # never needed: another sees all it sees
     lo[forced] = 1
     hi[forced] = 1
     link = sparse.hstack([-inc, sparse.identity(g)]).tocsr()
-    rows, start = [], 0
+    cover = []
+    start = 0
     for b in blocks:  # one covering row per goal, over its own weighted cells
-        wk = np.zeros(g)
-        wk[start:start + len(b[1])] = b[1]
-        rows.append(np.concatenate([np.zeros(n), wk]))
+        wk = np.zeros(n + g)
+        wk[n + start:n + start + len(b[1])] = b[1]
+        cover.append(wk)
         start += len(b[1])
-    cover = sparse.csr_matrix(np.array(rows))
     need = np.array([gk for _, _, gk, _ in goals], dtype=float)
-    count = sparse.csr_matrix(np.concatenate([np.ones(n), np.zeros(g)])[None, :])
-    res = milp(np.concatenate([np.ones(n), np.zeros(g)]),
-               integrality=np.concatenate([np.ones(n), np.zeros(g)]),
-               bounds=Bounds(lo, hi),
-               constraints=[LinearConstraint(link, -np.inf, 0),
-                            LinearConstraint(cover, need, np.inf),
+    return CoverageModel(n=n, lo=lo, hi=hi,
+                         rows=sparse.vstack([link, sparse.csr_matrix(np.array(cover))]).tocsr(),
+                         row_lo=np.concatenate([np.full(g, -np.inf), need]),
+                         row_hi=np.concatenate([np.zeros(g), np.full(len(need), np.inf)]))
+
+
+def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
+           eligible: np.ndarray, time_limit: float, goals) -> Selection:
+    """Minimum stations meeting every goal, by integer programming (``CoverageModel``)."""
+    import time
+
+    from scipy.optimize import Bounds, LinearConstraint, milp
+
+    t0 = time.perf_counter()
+    model = coverage_model(matrix, goals, forced, eligible)
+    n = model.n
+    cost = model.cost()
+    res = milp(cost, integrality=model.integrality(), bounds=Bounds(model.lo, model.hi),
+               constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi),
                             # only a plan better than greedy's is worth finding; none at
                             # all proves greedy's optimal
-                            LinearConstraint(count, 0, len(greedy.stations) - 1)],
+                            LinearConstraint(cost[None, :], 0, len(greedy.stations) - 1)],
                options={"time_limit": float(time_limit), "disp": False})
     elapsed = time.perf_counter() - t0
     status = {0: "optimal", 1: "time limit"}.get(res.status, f"failed: {res.message}")
@@ -253,11 +300,11 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
     if res.status == 2:  # infeasible: no plan with fewer stations exists
         status, bound = "optimal (greedy's plan: none with fewer stations exists)", \
             float(len(greedy.stations))
-    if bound is None:  # no bound from the search in time: the LP relaxation's is one
-        lp = milp(np.concatenate([np.ones(n), np.zeros(g)]), bounds=Bounds(lo, hi),
-                  constraints=[LinearConstraint(link, -np.inf, 0),
-                               LinearConstraint(cover, need, np.inf)],
-                  options={"time_limit": float(time_limit), "disp": False})
+    left = time_limit - elapsed
+    if bound is None and left > 0.5:  # no bound from the search: the LP relaxation's is one
+        lp = milp(cost, bounds=Bounds(model.lo, model.hi),
+                  constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi)],
+                  options={"time_limit": float(left), "disp": False})
         if lp.status == 0:
             bound = float(lp.fun)
             status += "; bound from the LP relaxation"
@@ -275,7 +322,8 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
             out = Selection(stations=_greedy_order(matrix, chosen, forced), covered=covered,
                             coverable=greedy.coverable, basis=greedy.basis,
                             greedy_count=greedy.greedy_count, goal=greedy.goal,
-                            method="exact", goals=greedy.goals)
+                            method="exact", goals=greedy.goals,
+                            goal_masks=greedy.goal_masks)
     out.backtracked_count = greedy.backtracked_count
     out.exact_count = exact_count
     out.lower_bound = bound

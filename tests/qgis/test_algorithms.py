@@ -217,3 +217,37 @@ def test_tour(sample, select_run, tmp_path):
         assert line[-1].distance(by_scan[leg["to_scan"]]) < 0.11
         total += leg.geometry().length()
     assert total == pytest.approx(results["ROUTE_LENGTH"], rel=1e-6)
+
+
+def test_route_with_the_scan_quality_options(sample, tmp_path):
+    """Incidence limit, per-class targets, columns from two sides and registration
+    overlap, all from the dialog's parameters: the report shows each one met."""
+    results = run("scanplan:route", {
+        "INPUT": str(sample), "OUTPUT": str(tmp_path / "plan.gpkg"),
+        "REPORT": str(tmp_path / "report.json"), "MAX_INCIDENCE": 60, "MIN_OVERLAP": 1.5,
+        "COLUMN_VIEWS": True, "COVERAGE_BY_CLASS": "wall=0.85; column=0.6", **FAST})
+    rep = report(results["REPORT"])
+    cfg = rep["config"]
+    assert (cfg["max_incidence"], cfg["min_overlap"], cfg["column_views"]) == (60, 1.5, True)
+    assert rep["coverage"]["by_class"]["wall"] >= 0.85
+    assert rep["coverage"]["by_class"]["column"] >= 0.6
+    assert rep["coverage"]["target_cells_by_reason"]["too oblique"] > 0
+    req = rep["requirements"]
+    assert req["overlap"]["connected"] is True and req["column_views"]["columns_unmet"] == []
+    n = results["N_STATIONS"]
+    linked = [e for e in req["overlap"]["edges"] if e[2] >= 1.5]
+    assert {s for e in linked for s in e[:2]} == set(range(1, n + 1))  # everyone shares
+
+
+def test_select_with_the_requirements_exactly(sample, candidates_run, tmp_path):
+    """scanplan:select hands columns and overlap to the exact selector, under its time
+    limit."""
+    results = run("scanplan:select", {
+        "INPUT": str(sample), "CANDIDATES": candidates_run["OUTPUT"], "COVERAGE": 0.8,
+        "OUTPUT": str(tmp_path / "stations.gpkg"), "REPORT": str(tmp_path / "report.json"),
+        "COLUMN_VIEWS": True, "MIN_OVERLAP": 1.0, "SELECTOR": "exact", "TIME_LIMIT": 5,
+        "SEED": 1})
+    sel = report(results["REPORT"])["selection"]
+    assert "--column-views and --min-overlap" in sel["exact_status"]
+    assert sel["exact_time_s"] <= 5 + 2  # rounds stop at the limit
+    assert sel["lower_bound"] is not None and sel["lower_bound"] <= results["N_STATIONS"]
