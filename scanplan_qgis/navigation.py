@@ -19,22 +19,11 @@ import shapely
 from scipy import sparse
 from scipy.sparse import csgraph
 
+from . import nav_graph
 from .clearance import Obstacles
 from .config import PlanConfig
 from .errors import ScanPlanError
 from .floorplan import FloorPlan
-
-# (dr, dc) of the forward half of the 16 moves, with the cells each move passes over
-MOVES = (
-    ((0, 1), ()),
-    ((1, 0), ()),
-    ((1, 1), ((0, 1), (1, 0))),
-    ((1, -1), ((0, -1), (1, 0))),
-    ((1, 2), ((0, 1), (1, 1))),
-    ((2, 1), ((1, 0), (1, 1))),
-    ((1, -2), ((0, -1), (1, -1))),
-    ((2, -1), ((1, 0), (1, -1))),
-)
 
 
 @dataclass
@@ -84,68 +73,99 @@ def navigation(plan: FloorPlan, obstacles: Obstacles, config: PlanConfig,
     x0, y0 = bounds[0], bounds[1]
     nx = int(math.ceil((bounds[2] - x0) / res))
     ny = int(math.ceil((bounds[3] - y0) / res))
-    cols, rows = np.meshgrid(np.arange(nx), np.arange(ny))
-    cx = x0 + (cols.ravel() + 0.5) * res
-    cy = y0 + (rows.ravel() + 0.5) * res
-    free = shapely.contains_xy(plan.floor, cx, cy)
-    idx = np.flatnonzero(free)
+    on_floor = _floor_mask(plan.floor, x0, y0, res, nx, ny)
     radius = nav_radius(config)
-    clearance = np.zeros(nx * ny)
-    clearance[idx] = obstacles.distance(np.column_stack((cx[idx], cy[idx])))
-    free &= clearance >= radius
+    loose_at = radius - res * math.sqrt(0.5)
+    clearance = _clearance(obstacles, on_floor, x0, y0, res, (loose_at, radius))
+    free = on_floor & (clearance >= radius)
     # a cell whose centre is within half a diagonal of free space may hold free points
-    loose = shapely.contains_xy(plan.floor, cx, cy) & (clearance >= radius - res * math.sqrt(0.5))
-    free = free.reshape(ny, nx)
-    loose = loose.reshape(ny, nx)
-    clearance = clearance.reshape(ny, nx)
+    loose = on_floor & (clearance >= loose_at)
     node = np.full((ny, nx), -1, dtype=np.int64)
-    node[free] = np.arange(int(free.sum()))
+    node[free] = np.arange(int(free.sum()))  # row-major, as nav_graph numbers them
 
-    src, dst, w = [], [], []
-    for (dr, dc), over in MOVES:
-        ok = _shifted(free, 0, 0, dr, dc) & _shifted(free, dr, dc, dr, dc)
-        for orr, occ in over:
-            ok &= _shifted(free, orr, occ, dr, dc)
-        r, c = np.nonzero(ok)
-        r, c = r + max(0, -dr), c + max(0, -dc)  # back to the move's origin cell
-        length = res * math.hypot(dr, dc)
-        # a move between two free centres dips at most to sqrt(d² - (L/2)²) from an
-        # obstacle; check the few moves near obstacles exactly
-        near = np.minimum(clearance[r, c], clearance[r + dr, c + dc]) < math.sqrt(
-            radius ** 2 + (length / 2) ** 2)
-        if near.any():
-            k = np.flatnonzero(near)
-            a = np.column_stack((x0 + (c[k] + 0.5) * res, y0 + (r[k] + 0.5) * res))
-            b = a + (dc * res, dr * res)
-            bad = ~obstacles.clear(shapely.linestrings(np.stack([a, b], axis=1)), radius)
-            keep = np.ones(len(r), dtype=bool)
-            keep[k[bad]] = False
-            r, c = r[keep], c[keep]
-        src.append(node[r, c])
-        dst.append(node[r + dr, c + dc])
-        w.append(np.full(len(r), length))
-    src, dst, w = np.concatenate(src), np.concatenate(dst), np.concatenate(w)
-    n = int(free.sum())
-    graph = sparse.csr_matrix((np.concatenate([w, w]), (np.concatenate([src, dst]),
-                                                        np.concatenate([dst, src]))),
-                              shape=(n, n))
+
+    def exact_clear(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        segs = shapely.linestrings(np.stack([a + (x0, y0), b + (x0, y0)], axis=1))
+        return obstacles.clear(segs, radius)
+
+    graph = nav_graph.build(free, node, clearance, res, radius, exact_clear)
     return Navigation(x0=x0, y0=y0, res=res, free=free, loose=loose, node=node, graph=graph,
                       obstacles=obstacles, radius=radius)
+
+
+def _floor_mask(floor, x0: float, y0: float, res: float, nx: int, ny: int) -> np.ndarray:
+    """Cells whose centre lies on the floor, rows from the bottom. A centre exactly on the
+    floor's edge may fall either way; the edge is an obstacle, so such a cell is never
+    free anyway."""
+    from affine import Affine
+    from rasterio import features
+
+    if floor.is_empty:
+        return np.zeros((ny, nx), dtype=bool)
+    top = features.rasterize([(floor, 1)], out_shape=(ny, nx), fill=0, dtype="uint8",
+                             transform=Affine(res, 0.0, x0, 0.0, -res, y0 + ny * res))
+    return top[::-1].astype(bool)
+
+
+#: boundary samples of the obstacles are at most this fraction of a cell apart
+_SAMPLE = 0.25
+
+
+def _clearance(obstacles: Obstacles, on_floor: np.ndarray, x0: float, y0: float,
+               res: float, thresholds: tuple[float, ...]) -> np.ndarray:
+    """Distance of each floor cell's centre to the nearest obstacle, exact wherever it
+    decides a threshold, and elsewhere a lower bound within a cell of it (0 off the floor).
+
+    The obstacles' outlines are sampled every quarter cell and the cells holding a
+    sample (or, for solid shapes, whose centre they cover) marked; a distance transform
+    gives each centre its distance D to the nearest marked centre. The true distance d
+    then lies within e = res (sqrt(1/2) + 1/8) of D: the nearest obstacle point has a
+    sample within res/8, in a cell whose centre is within res sqrt(1/2) of it, and the
+    nearest marked centre has a sample that near. Only the centres with
+    |D - threshold| <= e need the exact distance (a thin band along the obstacles)."""
+    from scipy import ndimage
+
+    ny, nx = on_floor.shape
+    out = np.zeros((ny, nx))
+    if not on_floor.any():
+        return out
+    if not len(obstacles.geometry):
+        out[on_floor] = np.inf
+        return out
+    # obstacles within this margin of the raster count; farther ones decide nothing here
+    pad = int(math.ceil(max(thresholds) / res)) + 4
+    marked = np.zeros((ny + 2 * pad, nx + 2 * pad), dtype=bool)
+    geoms = obstacles.geometry
+    pts = shapely.get_coordinates(shapely.segmentize(geoms, res * _SAMPLE))  # rings too
+    c = np.floor((pts[:, 0] - x0) / res).astype(np.int64) + pad
+    r = np.floor((pts[:, 1] - y0) / res).astype(np.int64) + pad
+    keep = (c >= 0) & (c < nx + 2 * pad) & (r >= 0) & (r < ny + 2 * pad)
+    marked[r[keep], c[keep]] = True
+    solid = np.isin(shapely.get_type_id(geoms), (3, 6))
+    if solid.any():
+        marked |= _floor_mask(shapely.union_all(geoms[solid]), x0 - pad * res, y0 - pad * res,
+                              res, nx + 2 * pad, ny + 2 * pad)
+    if not marked.any():  # no obstacle near the raster
+        far = np.zeros_like(on_floor)
+        out[on_floor] = np.inf
+    else:
+        approx = ndimage.distance_transform_edt(~marked)[pad:pad + ny, pad:pad + nx] * res
+        e = res * (math.sqrt(0.5) + _SAMPLE / 2) * (1 + 1e-9)
+        far = np.zeros_like(on_floor)
+        for t in thresholds:
+            far |= np.abs(approx - t) <= e
+        far &= on_floor
+        out[on_floor] = np.maximum(approx[on_floor] - e, 0.0)
+    rr, cc = np.nonzero(far)
+    out[rr, cc] = obstacles.distance(np.column_stack((x0 + (cc + 0.5) * res,
+                                                      y0 + (rr + 0.5) * res)))
+    return out
 
 
 def nav_radius(config: PlanConfig) -> float:
     """The clearance the graph keeps: the robot radius, and never less than half the
     longest move (a knight's move), so that no move can jump over a thin wall."""
     return max(config.robot_radius, config.nav_resolution * math.sqrt(5) / 2 * 1.001)
-
-
-def _shifted(free: np.ndarray, orr: int, occ: int, dr: int, dc: int) -> np.ndarray:
-    """free[r + orr, c + occ] over the origin cells (r, c) of a (dr, dc) move that stays in
-    the raster; the origin window is rows max(0,-dr).. and cols max(0,-dc)..."""
-    ny, nx = free.shape
-    r0, r1 = max(0, -dr), ny - max(0, dr)
-    c0, c1 = max(0, -dc), nx - max(0, dc)
-    return free[r0 + orr:r1 + orr, c0 + occ:c1 + occ]
 
 
 @dataclass
