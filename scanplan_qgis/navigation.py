@@ -12,7 +12,7 @@ taut against the exact free space, so a leg is an any-angle polyline a robot can
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
@@ -37,9 +37,12 @@ class Navigation:
     graph: sparse.csr_matrix
     obstacles: Obstacles
     radius: float
+    _cells: np.ndarray | None = field(default=None, repr=False)
 
     def centres(self, nodes: np.ndarray) -> np.ndarray:
-        flat = np.flatnonzero(self.node.ravel() >= 0)[nodes]
+        if self._cells is None:  # each node's flat raster index, found once
+            self._cells = np.flatnonzero(self.node.ravel() >= 0)
+        flat = self._cells[nodes]
         row, col = np.divmod(flat, self.free.shape[1])
         return np.column_stack((self.x0 + (col + 0.5) * self.res, self.y0 + (row + 0.5) * self.res))
 
@@ -172,6 +175,34 @@ def nav_radius(config: PlanConfig) -> float:
 class Distances:
     nodes: np.ndarray  # graph node of each point
     matrix: np.ndarray  # (n, n) shortest drivable distances, m (inf when unreachable)
+    stations: StationGraph | None = None  # for many points: the graph between them
+
+
+@dataclass
+class StationGraph:
+    """Distances between many points without a Dijkstra over the whole floor per point.
+
+    Exact edges: every pair in plain sight of each other (a straight segment keeping the
+    radius: the true shortest path) and each point's nearest points by a Dijkstra that
+    stops at them. Where those leave parts of the floor unjoined, one Dijkstra from all
+    points at once adds the cheapest path across each border of their geodesic Voronoi
+    regions. Distances between other pairs are shortest paths in this graph: real
+    drivable paths through the points between, exact wherever the true shortest path
+    passes near them."""
+
+    of_point: np.ndarray  # vertex (unique node) of each point
+    roots: np.ndarray  # graph node of each vertex
+    hop: np.ndarray  # (k, k) predecessors of the vertex graph's shortest paths
+    how: dict  # (vertex a, vertex b) -> "straight", "grid" or (node in a, node in b)
+    pred: np.ndarray | None  # the all-points shortest-path tree, when it ran
+    search: nav_graph.AStar | None = None  # for the legs, made on the first
+
+
+#: beyond this many points, distances come from a StationGraph instead of one Dijkstra
+#: over the whole floor per point
+DIRECT_MAX = 30
+NEAREST = 10  # each point's nearest points by a bounded Dijkstra
+NEAREST_LIMIT = 40.0  # m: how far that Dijkstra looks
 
 
 def distances(nav: Navigation, xy: np.ndarray, names: list[str]) -> Distances:
@@ -182,6 +213,8 @@ def distances(nav: Navigation, xy: np.ndarray, names: list[str]) -> Distances:
         raise ScanPlanError(
             f"{', '.join(bad)}: no free space within reach for the robot (--robot-radius "
             f"{nav.radius} m); move them or lower --robot-radius")
+    if len(nodes) > DIRECT_MAX:
+        return _station_distances(nav, np.asarray(xy, dtype=float), nodes)
     n_nodes = nav.graph.shape[0]
     chunk = max(1, int(2e7 // max(1, n_nodes)))
     mat = np.empty((len(nodes), len(nodes)))
@@ -193,6 +226,135 @@ def distances(nav: Navigation, xy: np.ndarray, names: list[str]) -> Distances:
     mat = mat + off[:, None] + off[None, :]
     np.fill_diagonal(mat, 0.0)
     return Distances(nodes=nodes, matrix=mat)
+
+
+def _station_distances(nav: Navigation, xy: np.ndarray, nodes: np.ndarray) -> Distances:
+    roots, of_point = np.unique(nodes, return_inverse=True)
+    k = len(roots)
+    g = nav.graph
+    target_of = np.full(g.shape[0], -1, dtype=np.int64)
+    target_of[roots] = np.arange(k)
+    near_t, near_d = nav_graph.nearest_targets(g.indptr, g.indices, g.data, roots, target_of,
+                                               min(NEAREST, k - 1), NEAREST_LIMIT)
+    src = np.repeat(np.arange(k), near_t.shape[1])
+    ok = near_t.ravel() >= 0
+    ga, gb, gd = src[ok], near_t.ravel()[ok], near_d.ravel()[ok]
+    sa, sb, sd = _straight_pairs(nav, nav.centres(roots))
+    how: dict = {}
+    for a, b in zip(ga.tolist(), gb.tolist(), strict=True):
+        how[a, b] = how[b, a] = "grid"
+    for a, b in zip(sa.tolist(), sb.tolist(), strict=True):
+        how[a, b] = how[b, a] = "straight"  # never longer than the grid's path
+    ea, eb, ed = np.concatenate([ga, sa]), np.concatenate([gb, sb]), np.concatenate([gd, sd])
+    pred = None
+    # the parts the floor joins must be joined here too
+    _, floor_part = csgraph.connected_components(g, directed=False)
+    n_floor = len(np.unique(floor_part[roots]))
+    between = _min_graph(ea, eb, ed, k)
+    if csgraph.connected_components(between, directed=False)[0] > n_floor:
+        dist, pred, source = csgraph.dijkstra(g, directed=False, indices=roots,
+                                              min_only=True, return_predecessors=True)
+        region = np.where(source >= 0, target_of[np.maximum(source, 0)], -1)
+        u, v, cost = nav_graph.boundary_edges(g.indptr, g.indices, g.data, region, dist)
+        ru, rv = region[u], region[v]
+        order = np.lexsort((cost, rv, ru))  # the cheapest crossing of each border
+        u, v, cost, ru, rv = u[order], v[order], cost[order], ru[order], rv[order]
+        first = np.r_[True, (np.diff(ru) != 0) | (np.diff(rv) != 0)] if len(ru) else \
+            np.zeros(0, dtype=bool)
+        new = first & np.array([(a, b) not in how for a, b in zip(ru.tolist(), rv.tolist(),
+                                                                  strict=True)], dtype=bool)
+        for a, b, x, y in zip(ru[new].tolist(), rv[new].tolist(), u[new].tolist(),
+                              v[new].tolist(), strict=True):
+            how[a, b], how[b, a] = (x, y), (y, x)
+        between = _min_graph(np.r_[ea, ru[new]], np.r_[eb, rv[new]], np.r_[ed, cost[new]], k)
+    d, hop = csgraph.dijkstra(between, directed=False, return_predecessors=True)
+    off = np.hypot(*(nav.centres(nodes) - xy).T)
+    mat = d[of_point][:, of_point] + off[:, None] + off[None, :]
+    np.fill_diagonal(mat, 0.0)
+    return Distances(nodes=nodes, matrix=mat,
+                     stations=StationGraph(of_point=of_point, roots=roots, hop=hop, how=how,
+                                           pred=pred))
+
+
+def _min_graph(a: np.ndarray, b: np.ndarray, w: np.ndarray, k: int) -> sparse.csr_matrix:
+    """Symmetric sparse graph keeping the cheapest of parallel edges."""
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    order = np.lexsort((w, hi, lo))
+    lo, hi, w = lo[order], hi[order], w[order]
+    first = np.r_[True, (np.diff(lo) != 0) | (np.diff(hi) != 0)] if len(lo) else \
+        np.zeros(0, dtype=bool)
+    lo, hi, w = lo[first], hi[first], np.maximum(w[first], 1e-9)
+    return sparse.csr_matrix((np.r_[w, w], (np.r_[lo, hi], np.r_[hi, lo])), shape=(k, k))
+
+
+#: points closer than this (m) are tested for a straight drivable segment between them
+STRAIGHT_RANGE = 15.0
+
+
+def _straight_pairs(nav: Navigation, xy: np.ndarray):
+    """Pairs of points (i < j) within STRAIGHT_RANGE joined by a straight segment that
+    keeps the robot radius, with its length."""
+    from scipy.spatial import cKDTree
+
+    pairs = cKDTree(xy).query_pairs(STRAIGHT_RANGE, output_type="ndarray")
+    if not len(pairs):
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
+    a, b = pairs[:, 0], pairs[:, 1]
+    ok = nav.obstacles.clear(shapely.linestrings(np.stack([xy[a], xy[b]], axis=1)),
+                             nav.radius)
+    a, b = a[ok], b[ok]
+    return a, b, np.hypot(*(xy[a] - xy[b]).T)
+
+
+def station_leg(nav: Navigation, dist: Distances, i: int, j: int, a_xy,
+                b_xy) -> shapely.LineString:
+    """The drivable polyline between points i and j along the station graph, pulled
+    taut."""
+    sg = dist.stations
+    ra, rb = int(sg.of_point[i]), int(sg.of_point[j])
+    hops = [rb]
+    while hops[-1] != ra:
+        h = int(sg.hop[ra, hops[-1]])
+        if h < 0:
+            raise ScanPlanError("internal: a leg between connected stations has no path")
+        hops.append(h)
+    hops.reverse()
+    chain: list[int] = [int(sg.roots[ra])]
+    g = nav.graph
+    for p, q in zip(hops[:-1], hops[1:], strict=True):
+        how = sg.how[p, q]
+        if how == "straight":
+            chain.append(int(sg.roots[q]))
+        elif how == "grid":
+            if sg.search is None:
+                c = nav.centres(np.arange(g.shape[0]))
+                sg.search = nav_graph.AStar(g, np.ascontiguousarray(c[:, 0]),
+                                            np.ascontiguousarray(c[:, 1]))
+            chain += sg.search.path(sg.roots[p], sg.roots[q]).tolist()[1:]
+        else:
+            chain += _to_root(sg.pred, how[0])[::-1][1:] + _to_root(sg.pred, how[1])
+    pts = np.vstack([np.asarray(a_xy, float), _turns(nav.centres(np.array(chain))),
+                     np.asarray(b_xy, float)])
+    return _polyline(nav, pts, a_xy, b_xy)
+
+
+def _turns(pts: np.ndarray) -> np.ndarray:
+    """The grid path's vertices where it turns: a straight run between two turns is
+    already taut, and string pulling then tries far fewer shortcuts."""
+    if len(pts) <= 2:
+        return pts
+    step = np.diff(pts, axis=0)
+    cross = step[:-1, 0] * step[1:, 1] - step[:-1, 1] * step[1:, 0]
+    dot = (step[:-1] * step[1:]).sum(axis=1)
+    turn = (np.abs(cross) > 1e-12) | (dot <= 0)
+    return pts[np.r_[True, turn, True]]
+
+
+def _to_root(pred: np.ndarray, x: int) -> list[int]:
+    out = [int(x)]
+    while pred[out[-1]] >= 0:
+        out.append(int(pred[out[-1]]))
+    return out
 
 
 def check_connected(dist: Distances, names: list[str], radius: float, anchor: int = 0) -> None:
@@ -221,6 +383,10 @@ def leg(nav: Navigation, a_xy, b_xy, a_node: int, b_node: int,
         chain.append(int(p))
     pts = np.vstack([np.asarray(a_xy, float), nav.centres(np.array(chain[::-1])),
                      np.asarray(b_xy, float)])
+    return _polyline(nav, pts, a_xy, b_xy)
+
+
+def _polyline(nav: Navigation, pts: np.ndarray, a_xy, b_xy) -> shapely.LineString:
     pts = pts[np.r_[True, np.any(np.abs(np.diff(pts, axis=0)) > 1e-9, axis=1)]]
     return shapely.LineString(_pull_taut(pts, nav)) if len(pts) >= 2 else \
         shapely.LineString([a_xy, b_xy])

@@ -28,6 +28,7 @@ from .navigation import (
     distances,
     leg,
     navigation,
+    station_leg,
     taut_legs,
 )
 from .readers import read_plan
@@ -248,6 +249,8 @@ def plan(source: str | FloorPlan, config: PlanConfig | None = None,
             legs.append(cache[a, b])
         elif (b, a) in cache:
             legs.append(shapely.reverse(cache[b, a]))
+        elif dist.stations is not None:
+            legs.append(station_leg(nav, dist, int(a), int(b), pts[a], pts[b]))
         else:
             legs.append(leg(nav, pts[a], pts[b], dist.nodes[a], dist.nodes[b]))
     if penalty:  # the tour's own length and bounds count the penalties: report metres

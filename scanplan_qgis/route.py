@@ -1,5 +1,6 @@
-"""Open travelling-salesman route: ant colony system, then 2-opt (paper 2.6), checked
-against Held-Karp (exact, up to 16 points) or its 1-tree lower bound.
+"""Open travelling-salesman route: ant colony system, then 2-opt (paper 2.6), polished by
+iterated local search (``local_search``), checked against Held-Karp (exact, up to 16
+points) or its 1-tree lower bound. Past ACS_MAX stops the ants are left out.
 
 The open route (every station once, no return) is solved as a closed tour with a dummy
 node at zero distance from every station; cutting the tour at the dummy leaves the best
@@ -20,6 +21,8 @@ from . import _numba  # noqa: F401  (sets NUMBA_CACHE_DIR before numba loads)
 
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
+
+from . import local_search  # noqa: E402
 # isort: on
 
 BETA = 2.0
@@ -32,7 +35,9 @@ ALPHA = 0.1  # global evaporation
 class Tour:
     order: np.ndarray  # indices into the distance matrix, in visiting order
     length: float  # sum of the matrix distances along the order
-    method: str = "aco"  # aco (ant colony + 2-opt) or held-karp (exact)
+    # aco (ant colony + 2-opt), +ils (then iterated local search), ils (nearest neighbour
+    # + 2-opt, then iterated local search: big instances) or held-karp (exact)
+    method: str = "aco"
     optimum: float | None = None  # the exact optimum, when Held-Karp ran
     bound: float | None = None  # a proven lower bound otherwise
 
@@ -171,13 +176,29 @@ def open_route(dist: np.ndarray, start: int | None = None, seed: int = 0, ants: 
     if start is not None:
         d[0, 1:] = d[1:, 0] = big
         d[0, start + 1] = d[start + 1, 0] = 0.0
-    tour = _acs(d, ants, iterations, seed)
+    method = "aco"
+    if n <= ACS_MAX:
+        tour = _acs(d, ants, iterations, seed)
+    else:  # ants cost O(n²) a tour: past a few hundred stops local search does better
+        tour, method = _two_opt(d, _nearest_neighbour(d, 0)), "ils"
+    if n >= ILS_MIN:
+        before = _tour_length(d, tour)
+        tour = local_search.improve(d, tour, seed=seed)
+        if method == "aco" and _tour_length(d, tour) < before - 1e-9:
+            method = "aco+ils"
     k = int(np.flatnonzero(tour == 0)[0])
     path = np.concatenate([tour[k + 1:], tour[:k]]) - 1
     if start is not None and path[0] != start:
         path = path[::-1]
     length = float(sum(dist[a, b] for a, b in zip(path[:-1], path[1:], strict=True)))
-    return Tour(order=path.astype(np.int64), length=length)
+    return Tour(order=path.astype(np.int64), length=length, method=method)
+
+
+#: the ant colony builds routes up to this many stops; beyond, nearest neighbour + 2-opt
+#: starts the iterated local search
+ACS_MAX = 250
+#: from this many stops on, iterated local search polishes the route
+ILS_MIN = 8
 
 
 #: open routes of up to this many points are solved exactly by Held-Karp
