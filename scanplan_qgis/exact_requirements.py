@@ -23,9 +23,10 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import sparse
-from scipy.optimize import Bounds, LinearConstraint, milp
+from scipy.optimize import Bounds, LinearConstraint
 from scipy.sparse import csgraph
 
+from . import solver
 from .requirements import _apart, connect_on, seen_from_two_sides
 from .selection import _dominated, _met, coverage_model
 
@@ -134,11 +135,12 @@ def solve(matrix: sparse.csr_matrix, goals, forced: np.ndarray, eligible: np.nda
         if left <= 0.05:
             break
         rounds += 1
-        res = milp(cost, integrality=integrality, bounds=Bounds(np.array(lo), np.array(hi)),
-                   constraints=[LinearConstraint(sparse.vstack(rows).tocsr(),
-                                                 np.concatenate(row_lo),
-                                                 np.concatenate(row_hi))],
-                   options={"time_limit": float(min(step, left)), "disp": False})
+        res = solver.solve(cost, integrality=integrality,
+                           bounds=Bounds(np.array(lo), np.array(hi)),
+                           constraints=[LinearConstraint(sparse.vstack(rows).tocsr(),
+                                                         np.concatenate(row_lo),
+                                                         np.concatenate(row_hi))],
+                           time_limit=min(step, left))
         dual = getattr(res, "mip_dual_bound", None)
         if res.status == 2:  # no plan with fewer stations: the best so far is optimal
             bound, status = float(upper), "optimal"

@@ -18,6 +18,7 @@ import numpy as np
 import shapely
 from scipy import sparse
 from scipy.sparse import csgraph
+from scipy.spatial import cKDTree
 
 from . import nav_graph
 from .clearance import Obstacles
@@ -234,12 +235,23 @@ def _station_distances(nav: Navigation, xy: np.ndarray, nodes: np.ndarray) -> Di
     g = nav.graph
     target_of = np.full(g.shape[0], -1, dtype=np.int64)
     target_of[roots] = np.arange(k)
-    near_t, near_d = nav_graph.nearest_targets(g.indptr, g.indices, g.data, roots, target_of,
-                                               min(NEAREST, k - 1), NEAREST_LIMIT)
-    src = np.repeat(np.arange(k), near_t.shape[1])
+    xy_roots = nav.centres(roots)
+    sa, sb, sd = _straight_pairs(nav, xy_roots)
+    # A point whose nearest points are all in plain sight needs no search: any other
+    # point's path is at least its straight distance, so those are its nearest by path.
+    want = min(NEAREST, k - 1)
+    seen = sparse.csr_matrix((np.ones(len(sa), dtype=bool), (sa, sb)), shape=(k, k))
+    seen = seen + seen.T
+    _, close = cKDTree(xy_roots).query(xy_roots, k=want + 1)
+    close = close[:, 1:]
+    needs = ~np.asarray(seen[np.repeat(np.arange(k), want), close.ravel()]).reshape(
+        k, want).all(axis=1)
+    search = np.flatnonzero(needs)
+    near_t, near_d = nav_graph.nearest_targets(g.indptr, g.indices, g.data, roots[search],
+                                               target_of, want, NEAREST_LIMIT)
+    src = np.repeat(search, near_t.shape[1])
     ok = near_t.ravel() >= 0
     ga, gb, gd = src[ok], near_t.ravel()[ok], near_d.ravel()[ok]
-    sa, sb, sd = _straight_pairs(nav, nav.centres(roots))
     how: dict = {}
     for a, b in zip(ga.tolist(), gb.tolist(), strict=True):
         how[a, b] = how[b, a] = "grid"
@@ -294,8 +306,6 @@ STRAIGHT_RANGE = 15.0
 def _straight_pairs(nav: Navigation, xy: np.ndarray):
     """Pairs of points (i < j) within STRAIGHT_RANGE joined by a straight segment that
     keeps the robot radius, with its length."""
-    from scipy.spatial import cKDTree
-
     pairs = cKDTree(xy).query_pairs(STRAIGHT_RANGE, output_type="ndarray")
     if not len(pairs):
         return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)

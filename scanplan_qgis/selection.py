@@ -281,18 +281,22 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
     """Minimum stations meeting every goal, by integer programming (``CoverageModel``)."""
     import time
 
-    from scipy.optimize import Bounds, LinearConstraint, milp
+    from scipy.optimize import Bounds, LinearConstraint
+
+    from . import solver
 
     t0 = time.perf_counter()
     model = coverage_model(matrix, goals, forced, eligible)
     n = model.n
     cost = model.cost()
-    res = milp(cost, integrality=model.integrality(), bounds=Bounds(model.lo, model.hi),
-               constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi),
-                            # only a plan better than greedy's is worth finding; none at
-                            # all proves greedy's optimal
-                            LinearConstraint(cost[None, :], 0, len(greedy.stations) - 1)],
-               options={"time_limit": float(time_limit), "disp": False})
+    res = solver.solve(cost, integrality=model.integrality(),
+                       bounds=Bounds(model.lo, model.hi),
+                       constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi),
+                                    # only a plan better than greedy's is worth finding;
+                                    # none at all proves greedy's optimal
+                                    LinearConstraint(cost[None, :], 0,
+                                                     len(greedy.stations) - 1)],
+                       time_limit=max(1.0, time_limit - (time.perf_counter() - t0)))
     elapsed = time.perf_counter() - t0
     status = {0: "optimal", 1: "time limit"}.get(res.status, f"failed: {res.message}")
     dual = getattr(res, "mip_dual_bound", None)
@@ -302,9 +306,10 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
             float(len(greedy.stations))
     left = time_limit - elapsed
     if bound is None and left > 0.5:  # no bound from the search: the LP relaxation's is one
-        lp = milp(cost, bounds=Bounds(model.lo, model.hi),
-                  constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi)],
-                  options={"time_limit": float(left), "disp": False})
+        lp = solver.solve(cost, bounds=Bounds(model.lo, model.hi),
+                          constraints=[LinearConstraint(model.rows, model.row_lo,
+                                                        model.row_hi)],
+                          time_limit=left)
         if lp.status == 0:
             bound = float(lp.fun)
             status += "; bound from the LP relaxation"
