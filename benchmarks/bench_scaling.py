@@ -8,10 +8,9 @@ the stage raised the process's peak, else the highest RSS a 10 ms sampler saw in
 fits the growth exponent of time and memory against area (the slope on log-log axes).
 
 A route stage that runs past ``--route-budget`` is stopped; the run then reports the
-stage as unfinished with an estimate: the stations times two single-source Dijkstra runs
-on the navigation graph (one for the distance matrix, one for the leg), which is where it
-spends its time. The exact selector runs with ``--time-limit``; on the largest floor it
-runs without the route stage (its route is the greedy run's).
+stage as unfinished, with what had finished inside it. The exact selector runs with
+``--time-limit``; on the largest floor it runs without the route stage (its route is the
+greedy run's).
 
     python benchmarks/bench_scaling.py [--sizes 300 3000 30000] [--md OUT.md] [--json OUT]
 """
@@ -40,8 +39,6 @@ def child(args) -> None:
     def emit(**kw):
         print(TAG + json.dumps(kw), flush=True)
 
-    import numpy as np
-    from scipy.sparse import csgraph
 
     import scanplan_qgis.pipeline as P
     from scanplan_qgis.config import PlanConfig
@@ -65,35 +62,14 @@ def child(args) -> None:
                 seen["nav"] = out
             return out
 
-        def probed(*a, **k):
-            # a single-source Dijkstra first, timed, so that a stopped route stage can be
-            # estimated (only where the route is big enough to be stopped)
-            nav, xy = a[0], a[1]
-            seen["n_points"] = len(xy)
-            if len(xy) > 200:
-                node = int(nav.node_at(np.asarray(xy[:1]))[0])
-                t0 = time.perf_counter()
-                csgraph.dijkstra(nav.graph, directed=False, indices=max(node, 0),
-                                 return_predecessors=True)
-                t1 = time.perf_counter() - t0
-                seen["probe"] = {"dijkstra_s": t1, "nav_nodes": int(nav.graph.shape[0]),
-                                 "n_points": len(xy), "estimate_s": 2 * len(xy) * t1}
-                emit(event="probe", **seen["probe"])
-            return timed(*a, **k)
-
-        if name == "distances":
-            setattr(P, name, probed)
-            return
-
         setattr(P, name, timed)
 
-    for name in ("navigation", "distances", "taut_legs", "best_route", "leg"):
+    for name in ("navigation", "distances", "taut_legs", "best_route", "leg", "station_leg"):
         wrap(name)
 
     # and the exact selector's steps, each reported as it ends (a stopped run shows them)
-    import scipy.optimize
-
     import scanplan_qgis.selection as S
+    from scanplan_qgis import solver
 
     def wrap_step(mod, name, label):
         fn = getattr(mod, name, None)
@@ -114,7 +90,7 @@ def child(args) -> None:
     if args.selector != "greedy":
         wrap_step(S, "weighted_cells", "weighted_cells()")
         wrap_step(S, "_dominated", "dominated candidates")
-        wrap_step(scipy.optimize, "milp", "milp (HiGHS)")
+        wrap_step(solver, "solve", "HiGHS (hard deadline)")
 
     route_timer: list[threading.Timer] = []
 
@@ -337,10 +313,7 @@ def scaling_section(runs: list[dict], sizes: list[float]) -> tuple[str, list[str
             misses.append(
                 f"{a:,.0f} m² whole plan > {pre + rt['budget']:.0f} s (target 30 s): the route "
                 f"stage was stopped after {rt['budget']:.0f} s; the stages before it took "
-                f"{pre:.1f} s ({slow}). Route stage estimate ≈ {fmt(rt.get('estimate_s'))} s: "
-                f"{rt.get('n_points')} stations × 2 single-source Dijkstra runs × "
-                f"{fmt(rt.get('dijkstra_s'))} s on {rt.get('nav_nodes', 0):,} navigation "
-                "nodes")
+                f"{pre:.1f} s ({slow})")
         else:
             p = None
             misses.append(f"{a:,.0f} m² plan failed: {big.get('error')}")
@@ -366,11 +339,11 @@ def scaling_section(runs: list[dict], sizes: list[float]) -> tuple[str, list[str
                  or (r.get("route_timeout") or {}).get("parts") or {})
         prow.append([f"{a:,.0f}"] + [fmt(parts.get(k)) for k in
                                      ("navigation", "distances", "taut_legs", "best_route",
-                                      "leg")])
+                                      "leg", "station_leg")])
     text += ["Inside the navigation and route stages (s, instrumented engine calls; a stopped "
              "run shows what had finished):", "",
              table(["area m²", "navigation()", "distances()", "taut_legs()", "best_route()",
-                    "leg(), all legs"], prow), ""]
+                    "leg(), all legs", "station_leg(), all legs"], prow), ""]
     return "\n".join(text), misses
 
 
