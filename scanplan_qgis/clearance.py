@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,7 +22,10 @@ class Obstacles:
 
     def distance(self, xy: np.ndarray) -> np.ndarray:
         """Exact distance of each point to the nearest obstacle (inf when there is none)."""
-        pts = shapely.points(np.asarray(xy, dtype=float).reshape(-1, 2))
+        return _in_threads(self._distance, np.asarray(xy, dtype=float).reshape(-1, 2))
+
+    def _distance(self, xy: np.ndarray) -> np.ndarray:
+        pts = shapely.points(xy)
         out = np.full(len(pts), np.inf)
         if len(self.geometry) and len(pts):
             idx, dist = self.tree.query_nearest(pts, return_distance=True, all_matches=False)
@@ -29,12 +34,30 @@ class Obstacles:
 
     def clear(self, geoms: np.ndarray, radius: float) -> np.ndarray:
         """True for each geometry (point, segment) farther than ``radius`` from every obstacle."""
-        geoms = np.asarray(geoms, dtype=object)
+        return _in_threads(lambda part: self._clear(part, radius),
+                           np.asarray(geoms, dtype=object))
+
+    def _clear(self, geoms: np.ndarray, radius: float) -> np.ndarray:
         ok = np.ones(len(geoms), dtype=bool)
         if len(self.geometry) and len(geoms):
             hit = self.tree.query(geoms, predicate="dwithin", distance=radius * (1 - 1e-9))
             ok[hit[0]] = False
         return ok
+
+
+#: from this many queries on, they are split between threads (shapely releases the GIL)
+_CHUNK = 20_000
+
+
+def _in_threads(fn, items: np.ndarray) -> np.ndarray:
+    """fn over items, in one part per core when there are many."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else \
+        (os.cpu_count() or 1)
+    n = min(cores, len(items) // _CHUNK)
+    if n <= 1:
+        return fn(items)
+    with ThreadPoolExecutor(n) as ex:
+        return np.concatenate(list(ex.map(fn, np.array_split(items, n))))
 
 
 def obstacles(plan: FloorPlan, config: PlanConfig, classes=None) -> Obstacles:

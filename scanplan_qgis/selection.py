@@ -189,6 +189,7 @@ def _met(covered: np.ndarray, goals) -> bool:
 AUTO_MAX_NNZ = 3_000_000
 AUTO_TIME_LIMIT = 15.0  # s: auto proves small optima and bounds the rest, it does not wait
 AUTO_MAX_CANDIDATES = 2_500
+LP_SHARE = 0.3  # of the exact selector's time, at most, for the LP relaxation's bound
 
 
 def weighted_cells(matrix: sparse.csr_matrix, cells: np.ndarray | None = None):
@@ -289,31 +290,39 @@ def _exact(matrix: sparse.csr_matrix, greedy: Selection, forced: np.ndarray,
     model = coverage_model(matrix, goals, forced, eligible)
     n = model.n
     cost = model.cost()
+    upper = len(greedy.stations)
+    # The LP relaxation first, on a share of the time: a bound that holds whatever the
+    # search does later (HiGHS may be stopped before its own root LP is solved), and
+    # when it rounds up to greedy's count it proves greedy's plan optimal by itself.
+    lp = solver.solve(cost, bounds=Bounds(model.lo, model.hi),
+                      constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi)],
+                      time_limit=max(0.5, LP_SHARE * time_limit))
+    bound = float(lp.fun) if lp.status == 0 else None
+    from_lp = bound is not None
+    if bound is not None and math.ceil(bound - 1e-6) >= upper:
+        out = greedy
+        out.exact_count, out.lower_bound = upper, float(upper)
+        out.exact_status = "optimal (greedy's plan: the LP bound rounds up to it)"
+        out.exact_time_s = time.perf_counter() - t0
+        return out
     res = solver.solve(cost, integrality=model.integrality(),
                        bounds=Bounds(model.lo, model.hi),
                        constraints=[LinearConstraint(model.rows, model.row_lo, model.row_hi),
                                     # only a plan better than greedy's is worth finding;
                                     # none at all proves greedy's optimal
-                                    LinearConstraint(cost[None, :], 0,
-                                                     len(greedy.stations) - 1)],
+                                    LinearConstraint(cost[None, :], 0, upper - 1)],
                        time_limit=max(1.0, time_limit - (time.perf_counter() - t0)))
     elapsed = time.perf_counter() - t0
     status = {0: "optimal", 1: "time limit"}.get(res.status, f"failed: {res.message}")
     dual = getattr(res, "mip_dual_bound", None)
-    bound = None if dual is None or not np.isfinite(dual) else float(dual)
+    if dual is not None and np.isfinite(dual) and (bound is None or dual > bound):
+        bound, from_lp = float(dual), False
     if res.status == 2:  # infeasible: no plan with fewer stations exists
         status, bound = "optimal (greedy's plan: none with fewer stations exists)", \
-            float(len(greedy.stations))
-    left = time_limit - elapsed
-    if bound is None and left > 0.5:  # no bound from the search: the LP relaxation's is one
-        lp = solver.solve(cost, bounds=Bounds(model.lo, model.hi),
-                          constraints=[LinearConstraint(model.rows, model.row_lo,
-                                                        model.row_hi)],
-                          time_limit=left)
-        if lp.status == 0:
-            bound = float(lp.fun)
-            status += "; bound from the LP relaxation"
-        elapsed = time.perf_counter() - t0
+            float(upper)
+        from_lp = False
+    if from_lp and res.status != 0:
+        status += "; bound from the LP relaxation"
     out, exact_count = greedy, None
     if res.x is not None:
         chosen = np.flatnonzero(res.x[:n] > 0.5)

@@ -260,6 +260,54 @@ class _Scene:
     rad: float
 
 
+@numba.njit(cache=True, nogil=True)
+def _disc_index(px, py, own, rad, ny, nx):
+    """Which discs lie in which cell: each disc goes into its own cell and every cell its
+    bounding box touches (at most 4 more). Returns the cell -> group raster (-1: none),
+    and per group (in cell order) its points, in point order (a counting sort)."""
+    n = len(px)
+    count = np.zeros(ny * nx, dtype=np.int64)
+    mine = np.empty(5, dtype=np.int64)
+    for pass_ in range(2):
+        if pass_ == 1:
+            occ = np.full(ny * nx, -1, dtype=np.int32)
+            groups = 0
+            for c in range(ny * nx):
+                if count[c] > 0:
+                    occ[c] = groups
+                    groups += 1
+            ptr = np.zeros(groups + 1, dtype=np.int64)
+            for c in range(ny * nx):
+                if occ[c] >= 0:
+                    ptr[occ[c] + 1] = count[c]
+            for g in range(groups):
+                ptr[g + 1] += ptr[g]
+            fill = ptr[:-1].copy()
+            pts = np.empty(ptr[-1], dtype=np.int64)
+        for i in range(n):
+            k = 0
+            mine[k] = own[i]
+            k += 1
+            for ddx in (-rad, rad):
+                for ddy in (-rad, rad):
+                    c = int(np.floor(py[i] + ddy)) * nx + int(np.floor(px[i] + ddx))
+                    new = True
+                    for j in range(k):
+                        if mine[j] == c:
+                            new = False
+                    if new:
+                        mine[k] = c
+                        k += 1
+            for j in range(k):
+                if pass_ == 0:
+                    count[mine[j]] += 1
+                else:
+                    g = occ[mine[j]]
+                    pts[fill[g]] = i
+                    fill[g] += 1
+    return occ.reshape(ny, nx), ptr, pts
+
+
 def _scene(grid: Grid, config: PlanConfig, pad: int) -> _Scene:
     ny, nx = grid.shape[0] + 2 * pad, grid.shape[1] + 2 * pad
     tindex = np.pad(grid.target_index, pad, constant_values=-1)
@@ -275,27 +323,14 @@ def _scene(grid: Grid, config: PlanConfig, pad: int) -> _Scene:
     own = (row + pad) * nx + (col + pad)
     pcell = np.where(tindex.ravel()[own] >= 0, own, -1)
     rad = 0.5 * config.step / grid.res * 1.001
-    # each disc goes into every cell its bounding box touches (at most 4)
-    idx = np.arange(len(px))
-    cells, owners = [own], [idx]
-    for ddx in (-rad, rad):
-        for ddy in (-rad, rad):
-            c = np.floor(px + ddx).astype(np.int64)
-            r = np.floor(py + ddy).astype(np.int64)
-            cells.append(r * nx + c)
-            owners.append(idx)
-    # one 1-D key per (cell, point) pair: sorting it groups the discs by cell
-    keys = np.unique(np.concatenate(cells) * len(px) + np.concatenate(owners))
-    pair_cell, pair_point = np.divmod(keys, len(px)) if len(px) else (keys, keys)
-    uniq, first = np.unique(pair_cell, return_index=True)
-    occ = np.full(ny * nx, -1, dtype=np.int32)
-    occ[uniq] = np.arange(len(uniq), dtype=np.int32)
-    occ_ptr = np.append(first, len(keys)).astype(np.int64)
+    occ, occ_ptr, occ_pts = _disc_index(px, py, own, rad, ny, nx)
     occ = occ.reshape(ny, nx)
-    clear = ndimage.distance_transform_edt(occ < 0).astype(np.float32) if (occ >= 0).any() \
+    # chessboard distance: a lower bound of the Euclidean one (safe jumps), 8x cheaper
+    clear = ndimage.distance_transform_cdt(occ < 0, metric="chessboard").astype(np.float32) \
+        if (occ >= 0).any() \
         else np.full((ny, nx), np.float32(1e6))
     return _Scene(occ=occ, clear=clear, occ_ptr=occ_ptr,
-                  occ_pts=pair_point.astype(np.int64), px=px, py=py, pblock=pblock,
+                  occ_pts=occ_pts, px=px, py=py, pblock=pblock,
                   pnx=grid.point_normal[keep, 0].copy(), pny=grid.point_normal[keep, 1].copy(),
                   pcell=pcell, tindex=tindex, rad=rad)
 
