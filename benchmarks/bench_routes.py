@@ -6,8 +6,9 @@ floors (the sample and synthetic offices, selector greedy) with their drivable d
 matrices (``scanplan_qgis.navigation.distances`` on the plan's navigation graph). Every
 instance is an open route with a free start, as the pipeline solves it.
 
-Solvers: ``route.open_route`` (ACS + 2-opt, the pipeline's default ants, iterations and
-seed), ``route.best_route`` (what the pipeline keeps: ACS, then Held-Karp where it can),
+Solvers: ``route.open_route`` (ACS + 2-opt up to 250 stops, nearest neighbour + 2-opt
+beyond, then iterated local search; the pipeline's default ants, iterations and seed),
+``route.best_route`` (what the pipeline keeps: that, then Held-Karp where it can),
 ``route.held_karp`` (exact, up to 16 points), LKH-3 through PyPI ``elkai`` (integer
 millimetre weights) and OR-Tools' routing solver (guided local search, a time limit that
 grows with the instance: 1 s up to 16 points, then n / 50 s within 2-20 s). LKH: 10 runs,
@@ -172,14 +173,14 @@ def main() -> None:
                 peer_cells.append((L, p["time"]))
             else:
                 peer_cells.append(None)
-        res["ACS + 2-opt"] = aco.length
+        res["ACS + 2-opt + ILS"] = aco.length
         bk_name, bk = min(res.items(), key=lambda kv: kv[1])
         lb = hk.length if hk is not None else lower_bound(d, upper=bk)
         gap_aco = (aco.length - bk) / bk if bk > 0 else 0.0
         gap_best = (best.length - bk) / bk if bk > 0 else 0.0
         gaps.append((name, gap_aco))
         if gap_aco > 0.01:
-            misses.append(f"{name}: ACS + 2-opt {gap_aco:.2%} above the best known "
+            misses.append(f"{name}: ACS + 2-opt + ILS {gap_aco:.2%} above the best known "
                           f"({bk_name}); the pipeline's best_route: {gap_best:.2%}")
         row = [name, fmt(n), f"{bk:.1f} ({bk_name})",
                f"{aco.length:.1f}", f"{gap_aco:.2%}", f"{t_aco:.2f}",
@@ -191,7 +192,7 @@ def main() -> None:
         rows.append(row)
         log(f"routes: {name}: n={n} ACS {gap_aco:.2%} ({t_aco:.2f} s)")
 
-    out = ["## Routes: ACS + 2-opt vs Held-Karp, LKH, OR-Tools", "",
+    out = ["## Routes: ACS + 2-opt + ILS vs Held-Karp, LKH, OR-Tools", "",
            "Open routes (free start). Gaps are to the best known route of the instance; "
            "times in s, one thread. \"best_route\" is what the pipeline keeps (ACS, then "
            "Held-Karp up to 16 stops). Bound: the Held-Karp 1-tree lower bound (and the best "
@@ -202,19 +203,20 @@ def main() -> None:
         out += [f"- {k}: {v}"]
     if why or peers.get("errors"):
         out.append("")
-    out += [table(["instance", "n", "best known", "ACS + 2-opt m", "ACS gap", "ACS s",
+    out += [table(["instance", "n", "best known", "ours m", "ours gap", "ours s",
                    "best_route gap", "best_route s", "Held-Karp m / s", "LKH m (gap) / s",
                    "OR-Tools m (gap) / s", "1-tree bound (gap)"], rows), ""]
     if misses:
         out += ["**Misses of the 1 % target:**", ""] + [f"- {m}" for m in misses] + [""]
     else:
-        out += ["ACS + 2-opt is within 1 % of the best known route on every instance.", ""]
+        out += ["Ours (ACS + 2-opt + iterated local search; no ants past 250 stops) is within "
+                "1 % of the best known route on every instance.", ""]
     text = "\n".join(out)
     print(text)
     if args.md:
         Path(args.md).write_text(text + "\n")
         worst = max(gaps, key=lambda g: g[1]) if gaps else None
-        head = [f"routes: ACS + 2-opt within 1 % of the best known on "
+        head = [f"routes: ACS + 2-opt + ILS within 1 % of the best known on "
                 f"{sum(g <= 0.01 for _, g in gaps)} of {len(gaps)} instances"
                 + (f"; worst {worst[0]}: {worst[1]:.2%}" if worst else "")]
         Path(args.md + ".json").write_text(json.dumps({"headline": head}))

@@ -7,7 +7,8 @@ Runs, each in its own interpreter and within a time limit:
    exact vector line of sight;
 3. ``bench_scaling.py``: time and peak memory of every stage on synthetic floors of about
    300, 3,000 and 30,000 m², the growth exponents, and greedy against exact selection;
-4. ``bench_routes.py``: ACS + 2-opt against Held-Karp, LKH and OR-Tools.
+4. ``bench_routes.py``: ACS + 2-opt + iterated local search against Held-Karp, LKH and
+   OR-Tools.
 
 Writes bench/RESULTS.md (machine, commands, each table) and prints it. A part that fails
 or runs out of time leaves a note in its place; the rest still run.

@@ -517,7 +517,7 @@ def write_floor_layers(plans, path) -> tuple[Path, dict[str, int]]:
             parts["floor"][0].extend(shapely.get_parts(fp.floor))
             parts["floor"][1].extend(["floor"] * len(shapely.get_parts(fp.floor)))
             parts["room"][0].extend(fp.rooms)
-            parts["room"][1].extend([f"room{i + 1}" for i in range(len(fp.rooms))])
+            parts["room"][1].extend([fp.room_id(i) for i in range(len(fp.rooms))])
             for c, (geoms, ids) in parts.items():
                 if not geoms:
                     continue

@@ -53,6 +53,14 @@ class FloorPlan:
     #: class is); None = every element (IFC type and property filters set it)
     controlled: np.ndarray | None = None
     storey: str | None = None  # the building storey this plan cuts (IFC)
+    #: one per room: its element id (IfcSpace GlobalId, feature id), "" when the room
+    #: was formed from loose lines
+    room_ids: list[str] = field(default_factory=list)
+
+    def room_id(self, i: int) -> str:
+        """The room's own id, else a name from its position in ``rooms``."""
+        own = self.room_ids[i] if i < len(self.room_ids) else ""
+        return own or f"room{i + 1}"
 
     def of_class(self, classes) -> np.ndarray:
         """Boolean mask of the elements whose class is one of ``classes``."""
@@ -147,12 +155,16 @@ def build(records: list[Record], *, source: str, units: str, to_world: Affine6,
         rings += [shapely.Polygon(f.exterior) for f in faces]
     floor = floor_from_rings(rings) if rings else shapely.Polygon()
 
-    room_parts = [g for g, c in zip(geoms, classes, strict=True) if c == "room"]
-    rooms = [g for g in room_parts if g.geom_type == "Polygon" and g.area > 0]
-    loose_rooms = [g for g in room_parts if g.geom_type != "Polygon"]
+    room_parts = [(g, r.element_id) for g, c, r in zip(geoms, classes, records, strict=True)
+                  if c == "room"]
+    rooms = [g for g, _ in room_parts if g.geom_type == "Polygon" and g.area > 0]
+    room_ids = [str(i) for g, i in room_parts if g.geom_type == "Polygon" and g.area > 0]
+    loose_rooms = [g for g, _ in room_parts if g.geom_type != "Polygon"]
     if loose_rooms:
-        rooms += [p for p in shapely.get_parts(shapely.polygonize(
+        formed = [p for p in shapely.get_parts(shapely.polygonize(
             shapely.get_parts(shapely.node(shapely.union_all(loose_rooms))))) if p.area > 0]
+        rooms += formed
+        room_ids += [""] * len(formed)
 
     keep = ~np.isin(classes, list(AREA_CLASSES))
     plan = FloorPlan(
@@ -160,7 +172,8 @@ def build(records: list[Record], *, source: str, units: str, to_world: Affine6,
         element_ids=np.array([r.element_id for r in records], dtype=object)[keep].astype(str),
         layers=np.array([r.layer for r in records], dtype=object)[keep].astype(str),
         floor=floor, rooms=rooms, to_world=to_world, crs=crs, source=source, units=units,
-        unmapped_layers=dict(unmapped), mapped_layers=dict(mapped), notes=list(notes))
+        unmapped_layers=dict(unmapped), mapped_layers=dict(mapped), notes=list(notes),
+        room_ids=room_ids)
     return plan
 
 

@@ -115,6 +115,7 @@ def prepare(source: str | FloorPlan, config: PlanConfig,
         if fp.of_class(config.targets).any() and (fp.floor.is_empty or fp.floor.area <= 0):
             inf = infer_floor(fp, config)
             fp = dataclasses.replace(fp, floor=inf.floor, rooms=fp.rooms or inf.rooms,
+                                     room_ids=fp.room_ids if fp.rooms else [],
                                      openings=inf.openings, floor_inferred=True,
                                      notes=fp.notes + inf.notes)
         check_usable(fp, config.targets)

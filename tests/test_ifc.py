@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import geopandas as gpd
 import ifcopenshell.api.root
 import ifcopenshell.api.spatial
 import numpy as np
@@ -514,6 +515,20 @@ def test_fzk_haus(shared):
     assert "elevation 2.70 m, cut at z = 3.90 m" in " ".join(dg.notes)
     for plan in (eg, dg):
         assert all(info["storey"] == plan.storey for info in plan.element_info.values())
+
+
+def test_ifc_plan_keeps_the_spaces_global_ids(shared, tmp_path):
+    from helpers import run_cli
+
+    ifc = shared / "AC20-FZK-Haus.ifc"
+    gpkg = tmp_path / "floors.gpkg"
+    assert run_cli("ifc-plan", ifc, "-o", gpkg, "-q").returncode == 0
+    rooms = gpd.read_file(gpkg, layer="rooms")
+    eg = read_ifc(str(ifc), PlanConfig())[0]
+    assert len(eg.room_ids) == len(eg.rooms) == 6
+    assert set(eg.room_ids) <= set(rooms.global_id)
+    assert rooms.global_id.str.len().eq(22).all()  # IfcSpace GlobalIds, not room1, room2
+    assert set(rooms.ifc_type) == {"IfcSpace"}
 
 
 def test_example_hom_elevations_from_placements(shared):
