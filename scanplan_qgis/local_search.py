@@ -140,7 +140,8 @@ def _local_search(d, tour, pos, neigh, stack, top, active, scratch):
 
 
 @numba.njit(cache=True)
-def _length(d, tour):
+def tour_length(d, tour):
+    """Length of the closed tour."""
     s = 0.0
     n = len(tour)
     for k in range(n):
@@ -162,7 +163,7 @@ def _ils(d, tour, neigh, kicks, window, seed):
         stack[k] = tour[k]
     _local_search(d, tour, pos, neigh, stack, n, active, scratch)
     best = tour.copy()
-    best_len = _length(d, tour)
+    best_len = tour_length(d, tour)
     if n < 8:
         return best
     w = min(window, n - 1)
@@ -188,7 +189,7 @@ def _ils(d, tour, neigh, kicks, window, seed):
                 stack[top] = x
                 top += 1
         _local_search(d, tour, pos, neigh, stack, top, active, scratch)
-        length = _length(d, tour)
+        length = tour_length(d, tour)
         if length <= best_len + EPS:
             best_len = min(best_len, length)
             best[:] = tour

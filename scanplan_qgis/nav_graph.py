@@ -225,6 +225,16 @@ def _pop(heap_d, heap_n, size):
 
 
 @numba.njit(cache=True, nogil=True)
+def _grow(heap_d, heap_n, size):
+    """The heap's arrays, twice as long."""
+    bigger_d = np.empty(2 * len(heap_d))
+    bigger_n = np.empty(2 * len(heap_d), dtype=np.int64)
+    bigger_d[:size] = heap_d[:size]
+    bigger_n[:size] = heap_n[:size]
+    return bigger_d, bigger_n
+
+
+@numba.njit(cache=True, nogil=True)
 def _nearest_from(indptr, indices, data, target_of, src, k, limit, dist, stamp, tag,
                   out_t, out_d):
     """Dijkstra from ``src`` until ``k`` other targets are settled or the distance passes
@@ -257,12 +267,8 @@ def _nearest_from(indptr, indices, data, target_of, src, k, limit, dist, stamp, 
             if stamp[y] != tag or nd < dist[y]:
                 stamp[y] = tag
                 dist[y] = nd
-                if size >= len(heap_d):  # grow the heap
-                    bigger_d = np.empty(2 * len(heap_d))
-                    bigger_n = np.empty(2 * len(heap_d), dtype=np.int64)
-                    bigger_d[:size] = heap_d[:size]
-                    bigger_n[:size] = heap_n[:size]
-                    heap_d, heap_n = bigger_d, bigger_n
+                if size >= len(heap_d):
+                    heap_d, heap_n = _grow(heap_d, heap_n, size)
                 size = _push(heap_d, heap_n, size, nd, y)
     return found
 
@@ -342,11 +348,7 @@ def _astar(indptr, indices, data, xs, ys, src, dst, g, pred, stamp, tag):
                 g[y] = nd
                 pred[y] = x
                 if size >= len(heap_d):
-                    bigger_d = np.empty(2 * len(heap_d))
-                    bigger_n = np.empty(2 * len(heap_d), dtype=np.int64)
-                    bigger_d[:size] = heap_d[:size]
-                    bigger_n[:size] = heap_n[:size]
-                    heap_d, heap_n = bigger_d, bigger_n
+                    heap_d, heap_n = _grow(heap_d, heap_n, size)
                 size = _push(heap_d, heap_n, size,
                              nd + np.hypot(xs[y] - xs[dst], ys[y] - ys[dst]), y)
     if not found:

@@ -214,25 +214,10 @@ def _drop_disconnecting(matrix, graph, stations: list[int], keep: set[int],
                         goals) -> list[int]:
     """Backtracking under connectivity: drop stations, least unique first, while the
     goals still hold and the rest stay connected."""
-    from .selection import _met
+    from .selection import _drop_redundant
 
-    stations = list(stations)
-    changed = True
-    while changed and len(stations) > 1:
-        changed = False
-        counts = np.asarray(matrix[stations].sum(axis=0)).ravel()
-        unique = [int((counts[matrix.indices[matrix.indptr[i]:matrix.indptr[i + 1]]] == 1)
-                      .sum()) for i in stations]
-        for _, i in sorted(zip(unique, stations, strict=True), key=lambda t: (t[0], -t[1])):
-            if i in keep:
-                continue
-            cells = matrix.indices[matrix.indptr[i]:matrix.indptr[i + 1]]
-            after = counts > 0
-            after[cells[counts[cells] == 1]] = False
-            rest = np.array([s for s in stations if s != i], dtype=np.int64)
-            if _met(after, goals) and csgraph.connected_components(
-                    graph[rest][:, rest], directed=False)[0] == 1:
-                stations.remove(i)
-                changed = True
-                break
-    return stations
+    def connected(rest: np.ndarray) -> bool:
+        return csgraph.connected_components(graph[rest][:, rest], directed=False)[0] == 1
+
+    return [int(s) for s in _drop_redundant(matrix, np.array(stations, dtype=np.int64), keep,
+                                            goals, connected)]

@@ -50,13 +50,7 @@ class Tour:
         return max(0.0, (self.length - ref) / self.length)
 
 
-@numba.njit(cache=True)
-def _tour_length(d, tour):
-    s = 0.0
-    n = len(tour)
-    for k in range(n):
-        s += d[tour[k], tour[(k + 1) % n]]
-    return s
+_tour_length = local_search.tour_length
 
 
 @numba.njit(cache=True)

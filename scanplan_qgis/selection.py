@@ -393,8 +393,10 @@ def fixed_selection(matrix: sparse.csr_matrix, config: PlanConfig,
                      goal=int(math.ceil(config.coverage * basis - 1e-9)))
 
 
-def _drop_redundant(matrix, stations: np.ndarray, keep: set[int], goals) -> np.ndarray:
-    """Backtracking: remove stations whose loss keeps every goal, least unique first."""
+def _drop_redundant(matrix, stations: np.ndarray, keep: set[int], goals,
+                    allowed=None) -> np.ndarray:
+    """Backtracking: remove stations whose loss keeps every goal, least unique first;
+    ``allowed(rest)`` may veto a removal (the stations that would be left)."""
     stations = list(stations)
     changed = True
     while changed:
@@ -410,7 +412,8 @@ def _drop_redundant(matrix, stations: np.ndarray, keep: set[int], goals) -> np.n
             cells = matrix.indices[matrix.indptr[i]:matrix.indptr[i + 1]]
             after = counts > 0
             after[cells[counts[cells] == 1]] = False
-            if _met(after, goals):
+            if _met(after, goals) and (allowed is None or allowed(
+                    np.array([s for s in stations if s != i], dtype=np.int64))):
                 stations.remove(i)
                 changed = True
                 break

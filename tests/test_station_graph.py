@@ -80,3 +80,37 @@ def test_a_big_route_on_the_sample(monkeypatch):
         xy = shapely.get_coordinates(g)
         segs = shapely.linestrings(np.stack([xy[:-1], xy[1:]], axis=1))
         assert r.navigation.obstacles.clear(segs, r.navigation.radius * (1 - 1e-6)).all()
+
+
+def test_bounded_searches_match_scipy_dijkstra(sample):
+    """The nearest-target search and A* give scipy's Dijkstra distances."""
+    from scipy.sparse import csgraph
+
+    from scanplan_qgis import nav_graph
+
+    nav, pts = sample
+    g = nav.graph
+    nodes = np.unique(nav.node_at(pts))
+    target_of = np.full(g.shape[0], -1, dtype=np.int64)
+    target_of[nodes] = np.arange(len(nodes))
+    t, d = nav_graph.nearest_targets(g.indptr, g.indices, g.data, nodes[:10], target_of, 5,
+                                     1e9)
+    full = csgraph.dijkstra(g, directed=False, indices=nodes[:10])[:, nodes]
+    for i in range(10):
+        want = np.sort(np.delete(full[i], i))[:5]
+        assert np.allclose(d[i], want) and np.allclose(full[i, t[i]], d[i])
+    c = nav.centres(np.arange(g.shape[0]))
+    search = nav_graph.AStar(g, np.ascontiguousarray(c[:, 0]), np.ascontiguousarray(c[:, 1]))
+    for a, b in [(0, 1), (3, 9), (2, 7), (0, 1)]:  # again: the scratch arrays are reused
+        path = search.path(nodes[a], nodes[b])
+        assert path[0] == nodes[a] and path[-1] == nodes[b]
+        length = sum(g[x, y] for x, y in zip(path[:-1], path[1:], strict=True))
+        assert length == pytest.approx(full[a, b])
+
+
+def test_the_heap_grows():
+    from scanplan_qgis import nav_graph
+
+    d, n = np.arange(5.0), np.arange(5)
+    bd, bn = nav_graph._grow(d, n, 5)
+    assert len(bd) == 10 and (bd[:5] == d).all() and (bn[:5] == n).all()
