@@ -214,7 +214,7 @@ def distances(nav: Navigation, xy: np.ndarray, names: list[str]) -> Distances:
         raise ScanPlanError(
             f"{', '.join(bad)}: no free space within reach for the robot (--robot-radius "
             f"{nav.radius} m); move them or lower --robot-radius")
-    if len(nodes) > DIRECT_MAX:
+    if len(nodes) > DIRECT_MAX and len(np.unique(nodes)) > 1:
         return _station_distances(nav, np.asarray(xy, dtype=float), nodes)
     n_nodes = nav.graph.shape[0]
     chunk = max(1, int(2e7 // max(1, n_nodes)))

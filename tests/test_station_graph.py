@@ -114,3 +114,17 @@ def test_the_heap_grows():
     d, n = np.arange(5.0), np.arange(5)
     bd, bn = nav_graph._grow(d, n, 5)
     assert len(bd) == 10 and (bd[:5] == d).all() and (bn[:5] == n).all()
+
+
+def test_many_points_on_few_nodes(sample):
+    """Points sharing graph nodes (two stations in one cell) measure 0 between them
+    (plus their offsets) and get legs."""
+    nav, pts = sample
+    twice = np.vstack([pts[:20], pts[:20] + 0.01])
+    dist = N.distances(nav, twice, [str(i) for i in range(len(twice))])
+    assert dist.stations is not None
+    assert (np.diag(dist.matrix[:20, 20:]) < 0.1).all()
+    leg = N.station_leg(nav, dist, 0, 20, twice[0], twice[20])
+    assert leg.length < 0.1
+    same = N.distances(nav, np.repeat(pts[:1], 40, axis=0), ["p"] * 40)
+    assert same.stations is None and (same.matrix == 0).all()
