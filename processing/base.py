@@ -8,10 +8,12 @@ import tempfile
 from typing import Any
 
 from qgis.core import (
+    QgsProcessing,
     QgsProcessingAlgorithm,
     QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingFeedback,
+    QgsProcessingParameterFeatureSource,
     QgsProcessingUtils,
 )
 from qgis.PyQt.QtGui import QIcon
@@ -26,6 +28,7 @@ from .inputs import (
     input_parameters,
     prepare_plan,
 )
+from .outputs import copy_file, style_output
 from .params import (
     INPUT_FIELDS,
     config_args,
@@ -207,6 +210,20 @@ class ScanPlanAlgorithm(QgsProcessingAlgorithm):
                 feedback: QgsProcessingFeedback, plan: PlanInput, out: str) -> dict[str, Any]:
         """Copy the engine's files to the user's destinations; return the results."""
         raise NotImplementedError
+
+    def addPointsInput(self, name: str, label: str, help_text: str) -> None:
+        """A point layer input (candidates, stations, observers)."""
+        p = QgsProcessingParameterFeatureSource(name, label, [QgsProcessing.TypeVectorPoint])
+        p.setHelp(f"{help_text} Reprojected to the floor plan's CRS.")
+        self.addParameter(p)
+
+    def collectRaster(self, parameters: dict, context: QgsProcessingContext, out: str,
+                      style: str, title: str) -> str:
+        """The engine's raster copied to the OUTPUT destination and styled; its path."""
+        dest = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        copy_file(out + ".tif", dest)
+        style_output(context, dest, style, title)
+        return dest
 
     def points_input(self, parameters: dict, name: str, context: QgsProcessingContext,
                      feedback: QgsProcessingFeedback, plan: PlanInput, workdir: str,

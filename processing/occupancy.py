@@ -12,7 +12,6 @@ from qgis.core import (
 
 from .base import ScanPlanAlgorithm
 from .inputs import PlanInput
-from .outputs import copy_file, style_output
 from .params import DISCRETISE
 
 
@@ -36,7 +35,5 @@ class OccupancyAlgorithm(ScanPlanAlgorithm):
 
     def collect(self, parameters: dict, context: QgsProcessingContext,
                 feedback: QgsProcessingFeedback, plan: PlanInput, out: str) -> dict[str, Any]:
-        dest = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
-        copy_file(out + ".tif", dest)
-        style_output(context, dest, "occupancy", "Occupancy")
-        return {"OUTPUT": dest}
+        return {"OUTPUT": self.collectRaster(parameters, context, out, "occupancy",
+                                             "Occupancy")}

@@ -11,7 +11,6 @@ from qgis.core import (
     QgsProcessingFeedback,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
-    QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterRasterDestination,
 )
@@ -36,11 +35,9 @@ class SelectAlgorithm(ScanPlanAlgorithm):
              "route.")
 
     def addExtraInputs(self) -> None:
-        p = QgsProcessingParameterFeatureSource(
-            "CANDIDATES", "Candidate positions", [QgsProcessing.TypeVectorPoint])
-        p.setHelp("Points where a station may stand, for example the output of 'Candidate "
-                  "scan positions' or your own. Reprojected to the floor plan's CRS.")
-        self.addParameter(p)
+        self.addPointsInput("CANDIDATES", "Candidate positions",
+                            "Points where a station may stand, for example the output of "
+                            "'Candidate scan positions' or your own.")
 
     def addOutputs(self) -> None:
         self.addParameter(QgsProcessingParameterFeatureSink(

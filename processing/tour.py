@@ -11,7 +11,6 @@ from qgis.core import (
     QgsProcessingFeedback,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
-    QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
 )
 
@@ -33,11 +32,9 @@ class TourAlgorithm(ScanPlanAlgorithm):
              "stations and an ant colony system (Dorigo 1997) the visiting order.")
 
     def addExtraInputs(self) -> None:
-        p = QgsProcessingParameterFeatureSource(
-            "STATIONS", "Scan stations", [QgsProcessing.TypeVectorPoint])
-        p.setHelp("The stations to visit, for example the output of 'Select scan stations'. "
-                  "Reprojected to the floor plan's CRS.")
-        self.addParameter(p)
+        self.addPointsInput("STATIONS", "Scan stations",
+                            "The stations to visit, for example the output of 'Select scan "
+                            "stations'.")
 
     def addOutputs(self) -> None:
         self.addParameter(QgsProcessingParameterFeatureSink(

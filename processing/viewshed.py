@@ -5,17 +5,14 @@ from __future__ import annotations
 from typing import Any
 
 from qgis.core import (
-    QgsProcessing,
     QgsProcessingContext,
     QgsProcessingFeedback,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterFeatureSource,
     QgsProcessingParameterRasterDestination,
 )
 
 from .base import ScanPlanAlgorithm
 from .inputs import PlanInput
-from .outputs import copy_file, style_output
 from .params import DISCRETISE, VISIBILITY
 
 
@@ -32,11 +29,9 @@ class ViewshedAlgorithm(ScanPlanAlgorithm):
              "0 not visible, 255 outside the plan (no data).")
 
     def addExtraInputs(self) -> None:
-        p = QgsProcessingParameterFeatureSource(
-            "OBSERVERS", "Observer points (scanner positions)", [QgsProcessing.TypeVectorPoint])
-        p.setHelp("Scanner positions; each gives one band of the output, in feature order. "
-                  "Reprojected to the floor plan's CRS.")
-        self.addParameter(p)
+        self.addPointsInput("OBSERVERS", "Observer points (scanner positions)",
+                            "Scanner positions; each gives one band of the output, in "
+                            "feature order.")
 
     def addOutputs(self) -> None:
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Viewshed"))
@@ -57,8 +52,6 @@ class ViewshedAlgorithm(ScanPlanAlgorithm):
                 feedback: QgsProcessingFeedback, plan: PlanInput, out: str) -> dict[str, Any]:
         from qgis.core import QgsRasterLayer
 
-        dest = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
-        copy_file(out + ".tif", dest)
-        style_output(context, dest, "viewshed", "Viewshed")
+        dest = self.collectRaster(parameters, context, out, "viewshed", "Viewshed")
         bands = QgsRasterLayer(dest, "viewshed", "gdal").bandCount()
         return {"OUTPUT": dest, "N_OBSERVERS": bands}

@@ -185,10 +185,11 @@ def _one_station_suffices(matrix, goals, forced, usable, seers) -> bool:
     """A single station can meet everything (then connectivity asks nothing)."""
     if seers or len(forced) > 1:
         return False  # a column from two sides needs two stations
-    for c in (forced if len(forced) else np.flatnonzero(usable)):
-        if _met(matrix[int(c)].toarray().ravel(), goals):
-            return True
-    return False
+    rows = forced if len(forced) else np.flatnonzero(usable)
+    ok = np.ones(len(rows), dtype=bool)
+    for _, mask, need, _ in goals:  # the cells of each goal every candidate sees alone
+        ok &= np.asarray(matrix[rows][:, mask].sum(axis=1)).ravel() >= need
+    return bool(ok.any())
 
 
 def _separator_cuts(graph: sparse.csr_matrix,

@@ -111,20 +111,11 @@ def overlap_graph(matrix, rows: np.ndarray, need_cells: float) -> sparse.csr_mat
     return ov
 
 
-def connect(matrix, stations: list[int], eligible: np.ndarray,
-            need_cells: float) -> tuple[list[int], bool]:
-    """Candidates to add so that the stations' overlap graph is connected: each time, the
-    shortest chain of candidates from the first part to another part (fewest stations)."""
-    pool = np.flatnonzero(eligible | np.isin(np.arange(matrix.shape[0]), stations))
-    graph = overlap_graph(matrix, pool, need_cells).tocoo()
-    n = matrix.shape[0]
-    full = sparse.csr_matrix((graph.data, (pool[graph.row], pool[graph.col])), shape=(n, n))
-    return connect_on(full, stations)
-
-
 def connect_on(graph: sparse.csr_matrix, stations) -> tuple[list[int], bool]:
-    """``connect`` on a given overlap graph over all observers (edges only between the
-    usable ones)."""
+    """Candidates to add so that the stations' overlap graph is connected: each time, the
+    shortest chain of candidates from the first part to another part (fewest stations).
+    ``graph`` is the overlap graph over all observers (edges only between the usable
+    ones); returns (added, connected)."""
     chosen = [int(s) for s in stations]
     added: list[int] = []
     while True:

@@ -152,3 +152,15 @@ def test_plan_with_columns_and_overlap_exactly():
     lb = exact.selection.lower_bound
     assert lb is not None and lb <= len(exact.selection.stations) + 1e-9
     assert "--column-views and --min-overlap" in exact.selection.exact_status
+
+
+def test_one_station_that_sees_everything_needs_no_partner():
+    """No overlap edges at all, but one candidate meets the goal alone: one station."""
+    dense = np.zeros((4, 10), dtype=bool)
+    dense[0, :3] = dense[1, 3:7] = dense[2, 7:] = True
+    dense[3, :] = True
+    matrix = sparse.csr_matrix(dense)
+    goals = _goal(matrix, 1.0)
+    res = exact_requirements.solve(matrix, goals, np.zeros(0, np.int64), np.ones(4, bool),
+                                   None, sparse.csr_matrix((4, 4)), 5, 10.0)
+    assert res.proven and res.stations.tolist() == [3]
